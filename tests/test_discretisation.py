@@ -26,6 +26,7 @@ from aerorom.aeroelastic.gust_response import (
 from aerorom.aeroelastic.gust_study import compare_gust
 from aerorom.cases import section_flutter
 from aerorom.cases.discretisation import (
+    Accuracy,
     flutter_levels,
     gust_levels,
     indicial_levels,
@@ -230,6 +231,21 @@ def test_accuracy_refines_until_the_estimate_is_below_the_tolerance():
     capped = refine_to_accuracy(lv, 0.001, max_states=300)
     assert not capped.reached and capped.limit == 300 and capped.model.n_states <= 300
     assert "not reached" in capped.message() and "--allow-large" in capped.message()
+
+
+def test_accuracy_not_reached_on_equal_panels_with_a_flap_names_the_resolved_layout():
+    def capped(lattice: VortexLattice) -> str:
+        return Accuracy(lattice, 0, False, 0.1, 0.01, 300).message()
+
+    flapped = capped(VortexLattice(bound=10, hinge=0.6))  # the defaults' equal panels
+    assert "not reached" in flapped and "--layout resolved" in flapped
+    assert "--layout" not in capped(VortexLattice(bound=10, hinge=0.6, layout="resolved"))
+    assert "--layout" not in capped(VortexLattice(bound=10))  # no flap: nothing to resolve
+    reached = Accuracy(VortexLattice(bound=10, hinge=0.6), 0, True, 0.001, 0.01).as_dict()
+    assert (
+        reached["message"].startswith("accuracy 0.01 reached")
+        and "--layout" not in (reached["message"])
+    )
 
 
 def test_section_flutter_with_accuracy_computes_every_block_on_the_refined_lattice():

@@ -58,11 +58,11 @@ def test_default_layout_is_the_notes_equal_panels():
 def test_resolved_panels_put_the_hinge_on_an_edge_and_the_wake_at_the_flap_spacing():
     e = panel_edges(20, "resolved", C)
     assert e[0] == -1.0 and e[-1] == 1.0 and C in e
-    assert int((e > C).sum()) == 12 and np.all(np.diff(e) > 0)
-    assert np.allclose(np.diff(e)[8:], (1 - C) / 12)  # equal flap panels
+    assert int((e > C).sum()) == 6 and np.all(np.diff(e) > 0)
+    assert np.allclose(np.diff(e)[14:], (1 - C) / 6)  # equal flap panels
     g = VortexLattice(hinge=C, layout="resolved").geometry
-    assert np.isclose(g.dt, (1 - C) / 12) and np.isclose(g.x_wake[0] - 1, g.dt / 4)
-    assert g.wake == 600 and np.isclose(g.wake_length, 20.0)  # 10 chords at that spacing
+    assert np.isclose(g.dt, (1 - C) / 6) and np.isclose(g.x_wake[0] - 1, g.dt / 4)
+    assert g.wake == 300 and np.isclose(g.wake_length, 20.0)  # 10 chords at that spacing
     with pytest.raises(ValueError, match="layout must be one of uniform, resolved"):
         VortexLatticeGeometry(8, 16, layout="cosine")
     with pytest.raises(ValueError, match="needs a flap hinge"):
@@ -70,7 +70,7 @@ def test_resolved_panels_put_the_hinge_on_an_edge_and_the_wake_at_the_flap_spaci
     with pytest.raises(ValueError, match="rate_correction is for equal panels"):
         VortexLatticeGeometry(8, 16, hinge=C, layout="resolved", rate_correction=True)
     lattice = VortexLattice(hinge=C, layout="resolved")
-    assert lattice.n_states == 640 and lattice.state_names[620] == "gamma_p0"
+    assert lattice.n_states == 340 and lattice.state_names[320] == "gamma_p0"
 
 
 def test_dense_operator_and_synthesis_agree_on_resolved_panels():
@@ -100,9 +100,15 @@ def test_resolved_lattice_refines_into_the_same_layout():
     assert np.isclose(m.geometry.wake_length, 20.0)  # the wake keeps its length
 
 
-#: The largest relative errors of the resolved lattice at the defaults (M = 20, 10-chord wake)
-#: for k = 0.05, 0.2, 0.5 (docs/flap_gust.md lists every k), and of the equal panels'.
-HINGE = {"flap": (0.06, 0.15), "pitch": (0.09, 0.24), "plunge": (0.135, 0.4), "gust": (0.23, 0.7)}
+#: Bounds on the largest relative hinge-moment errors of the resolved lattice at the defaults
+#: (M = 20, 10-chord wake) for k = 0.05, 0.2, 0.5 (docs/flap_gust.md lists every k; the
+#: target is 5 %, measured 1.1 to 1.3 %), and the equal panels' that it must beat.
+HINGE = {
+    "flap": (0.015, 0.15),
+    "pitch": (0.015, 0.24),
+    "plunge": (0.015, 0.4),
+    "gust": (0.015, 0.7),
+}
 
 
 @pytest.mark.parametrize("name", ["flap", "pitch", "plunge", "gust"])
@@ -112,18 +118,20 @@ def test_hinge_moment_and_lift_at_the_defaults_against_exact_theory(name):
     err = _errors(resolved, name, "hinge_moment").max()
     uniform = _errors(VortexLattice(elastic_axis=E, hinge=C), name, "hinge_moment").max()
     bound, equal = HINGE[name]
-    assert err < bound and uniform > equal and uniform > 2.5 * err, (err, uniform)
+    assert err < bound and uniform > equal and uniform > 10 * err, (err, uniform)
     lift = _errors(resolved, name, "lift").max()
-    assert lift < (0.018 if name == "flap" else 0.01), lift
+    # the flap's lift at k = 0.05 is the 10-chord wake's error (its panels' part is 0.56 %)
+    assert lift < (0.0125 if name == "flap" else 0.01), lift
 
 
-def test_resolved_lattice_converges_at_first_order():
-    # a wake spacing other than the trailing-edge panel's would make it stop converging
+def test_resolved_lattice_converges_at_second_order():
+    # with the newest wake vortex's share of the plate loaded; a wake spacing other than the
+    # trailing-edge panel's would make it stop converging
     lattices = [
         VortexLattice(bound=m, elastic_axis=E, hinge=C, layout="resolved") for m in (10, 20, 40)
     ]
     errs = [_errors(lattice, "pitch", "hinge_moment")[-1] for lattice in lattices]
-    assert 1.6 < errs[0] / errs[1] < 2.5 and 1.6 < errs[1] / errs[2] < 2.5, errs
+    assert 3.2 < errs[0] / errs[1] < 5 and 3.2 < errs[1] / errs[2] < 5, errs
 
 
 def test_flutter_at_a_high_reduced_frequency_within_two_percent():
@@ -161,3 +169,20 @@ def test_grid_block_by_columns_equals_its_dense_form(monkeypatch):
     x, y = np.random.default_rng(3).normal(size=(50, 2)), np.arange(3.0)
     assert np.allclose(chunked.matvec(x), dense.dense() @ x, rtol=1e-13)
     assert np.allclose(chunked.rmatvec(y), dense.dense().T @ y, rtol=1e-13)
+
+
+def test_the_newest_wake_vortex_loads_the_plate_only_in_unsteady_flow(monkeypatch):
+    from aerorom.aero import lattice_geometry
+
+    def gains(share: float, k: float) -> np.ndarray:
+        monkeypatch.setattr(lattice_geometry, "TRAILING_EDGE_SHARE", share)
+        ss = VortexLattice(bound=10, wake=60, elastic_axis=E, hinge=C, layout="resolved")
+        ss = ss.statespace()
+        z = np.exp(1j * k * (1 - C) / 3)  # the time step: three flap panels at M = 10
+        return ss.C @ np.linalg.solve(z * np.eye(ss.n_states) - ss.A, ss.B) + ss.D
+
+    # steady: the newest wake vortex is zero, so its share changes nothing
+    assert np.allclose(gains(0.25, 0.0), gains(0.0, 0.0), rtol=1e-12, atol=1e-12)
+    # unsteady: it loads the trailing edge, most the hinge moment (the longest arm there)
+    change = np.abs(gains(0.25, 0.5) - gains(0.0, 0.5)) / np.abs(gains(0.0, 0.5))
+    assert change[2].max() > 5 * change[0].max() > 0

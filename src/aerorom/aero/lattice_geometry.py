@@ -34,8 +34,15 @@ __all__ = [
 #: (a flap's panels equal and fine, the wake and the time step at their spacing, the panels
 #: ahead of the hinge closing in on it; :func:`panel_edges`).
 LAYOUTS: tuple[str, ...] = ("uniform", "resolved")
-#: The share of the panels that the ``resolved`` layout puts on the flap.
-FLAP_PANEL_SHARE = 0.6
+#: The share of the panels that the ``resolved`` layout puts on the flap: of 0.2 to 0.6,
+#: 0.3 keeps every hinge moment within 2 % and every lift within 1 % of exact theory for
+#: ``k <= 0.5`` at ``M = 20`` with the hinge at 0.2, 0.6 or 0.8 semichords, and the fewest
+#: wake vortices but one (``scripts/resolved_layout_share.py``).
+FLAP_PANEL_SHARE = 0.3
+#: The share of the newest wake vortex that lies on the plate: its cell runs from the last
+#: collocation point, a quarter panel ahead of the trailing edge, to three quarters behind
+#: it (:meth:`VortexLatticeGeometry.load_weights`).
+TRAILING_EDGE_SHARE = 0.25
 
 
 def _flap_panels(bound: int) -> int:
@@ -55,8 +62,8 @@ def panel_edges(bound: int, layout: str = "uniform", hinge: float | None = None)
     >>> panel_edges(4).tolist()
     [-1.0, -0.5, 0.0, 0.5, 1.0]
     >>> e = panel_edges(20, "resolved", 0.6)
-    >>> int((e > 0.6).sum()), float(e[8]), round(float(e[-1] - e[-2]), 6)
-    (12, 0.6, 0.033333)
+    >>> int((e > 0.6).sum()), float(e[14]), round(float(e[-1] - e[-2]), 6)
+    (6, 0.6, 0.066667)
     """
     M = int(bound)
     if layout == "uniform":
@@ -86,7 +93,7 @@ def time_step(bound: int, layout: str = "uniform", hinge: float | None = None) -
     Examples
     --------
     >>> time_step(20), round(time_step(20, "resolved", 0.6), 6)
-    (0.1, 0.033333)
+    (0.1, 0.066667)
     """
     if layout == "uniform":
         return 2.0 / int(bound)
@@ -165,7 +172,7 @@ class VortexLatticeGeometry:
         see it.
     layout : {"uniform", "resolved"}
         The chordwise panels (:func:`panel_edges`): ``uniform``, the note's equal panels
-        (default), or ``resolved`` (with a hinge): three fifths of the panels on the flap,
+        (default), or ``resolved`` (with a hinge): three tenths of the panels on the flap,
         equal, the others closing in on the hinge. Each panel keeps the 1/4-3/4 rule (its
         vortex at its quarter point, its collocation point at three quarters); the time step
         and the wake's spacing are the trailing-edge panel (:func:`time_step`), so the sheet
@@ -387,6 +394,19 @@ class VortexLatticeGeometry:
         added to the load is ``r(-1/2) (S[n+1] - S[n] + Gamma_w0[n]) / (2 ds)``. The chordwise
         redistribution of circulation keeps the first-order difference: its history is not in
         the state.
+
+        On ``resolved`` panels (second-order rate, :meth:`lag_weights`) the loads also count
+        the part of the vortex sheet that the newest wake vortex carries on the plate. Each
+        lumped vortex stands for the sheet between the collocation points either side of it
+        (on the steady flat plate ``Gamma_i`` is that integral of the exact loading to about
+        2 % of the largest ``Gamma``), so the newest wake vortex, a quarter step behind the
+        trailing edge, stands for the sheet from the last collocation point, a quarter panel
+        ahead of the edge, to three quarters behind it: a quarter of it,
+        :data:`TRAILING_EDGE_SHARE`, lies on the plate. In steady flow it is zero; in unsteady
+        flow the sheet is continuous across the edge (Kutta: ``gamma(1) = gamma_w(1)``), and
+        that quarter carries the load ``g(1) Gamma_w0[n+1] / 4`` (no rate part: ``r`` is zero
+        at the edge), with ``Gamma_w0[n+1] = S[n] - S[n+1]`` by Kelvin. Without it the hinge
+        moment, whose arm is longest at the edge, is first order in ``k dx``.
         """
         x, e, ds, c = self.x_bound, self.elastic_axis, self.dt, self.hinge
         rates = _rate_weights(x, e, c)
@@ -400,6 +420,12 @@ class VortexLatticeGeometry:
             R = np.vstack(rates)
             P = np.vstack(circulatory) + 1.5 * R / ds
             Q[:, : self.bound] = -2.0 * R / ds
+            # the newest wake vortex's share of the plate, Gamma_w0[n+1] / 4 at the edge
+            edge = TRAILING_EDGE_SHARE * self._edge_weights()[:, None]
+            P -= edge  # Gamma_w0[n+1] = sum Gamma_b[n] - sum Gamma_b[n+1] (+ beta Gamma_w0[n])
+            Q[:, : self.bound] += edge
+            if self.wake == 1:
+                Q[:, self.bound] += self.relaxation * edge[:, 0]
             return P, Q
         if self.rate_correction:
             net = np.array(_rate_weights(np.array([cv.QUARTER_CHORD]), e, c))[:, 0] / (2.0 * ds)
@@ -407,6 +433,14 @@ class VortexLatticeGeometry:
             Q[:, : self.bound] -= net[:, None]
             Q[:, self.bound] = net
         return P, Q
+
+    def _edge_weights(self) -> np.ndarray:
+        """The loads' circulatory weights ``g`` at the trailing edge (lift ``1``, moment
+        ``-(1 - e)``, hinge moment ``-(1 - c)``)."""
+        g = [1.0, -(cv.TRAILING_EDGE - self.elastic_axis)]
+        if self.hinge is not None:
+            g.append(-(cv.TRAILING_EDGE - self.hinge))
+        return np.array(g)
 
     def lag_weights(self) -> np.ndarray | None:
         """The loads' weights on the previous step's bound circulations, ``y[n+1] += Q2

@@ -174,7 +174,7 @@ LATTICE_SCHEMA = Schema(
             str,
             "uniform",
             "chordwise panels: uniform (the note's equal panels) or resolved (with a flap: "
-            "three fifths of the panels on the flap, the wake and time step at the flap "
+            "three tenths of the panels on the flap, the wake and time step at the flap "
             "panel's spacing, the flap's wash averaged over each cell; `aerorom docs "
             "discretisation`)",
             choices=LAYOUTS,

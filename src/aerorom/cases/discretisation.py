@@ -491,7 +491,7 @@ class Accuracy:
 
     def as_dict(self) -> dict[str, Any]:
         """JSON fields: ``tol``, ``reached``, ``error``, ``level``, ``wake_level``, ``limit``,
-        ``history``."""
+        ``history`` and the one-line ``message``."""
         return {
             "tol": self.tol,
             "reached": self.reached,
@@ -500,6 +500,7 @@ class Accuracy:
             "wake_level": self.wake_level,
             "limit": self.limit,
             "history": self.history,
+            "message": self.message(),
         }
 
     def message(self) -> str:
@@ -512,8 +513,19 @@ class Accuracy:
         return (
             f"accuracy {self.tol:g} not reached: the lattice with {where} is the size limit of "
             f"{self.limit} states for the refined lattices (estimated error {err}); add "
-            "--allow-large to refine further"
+            f"--allow-large to refine further{_faster_layout(self.model)}"
         )
+
+
+def _faster_layout(model: Any) -> str:
+    """The advice for a flapped lattice on equal panels, whose errors are first order and
+    large at a high reduced frequency: the ``resolved`` layout converges faster."""
+    geometry = getattr(model, "geometry", None)
+    if getattr(geometry, "hinge", None) is None or getattr(geometry, "layout", None) != "uniform":
+        return ""
+    return (
+        ", or --layout resolved, which converges faster with a flap (aerorom docs discretisation)"
+    )
 
 
 def refine_to_accuracy(

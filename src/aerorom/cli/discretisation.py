@@ -120,15 +120,5 @@ def report_accuracy(block: dict[str, Any] | None) -> None:
     acc = (block or {}).get("accuracy")
     if not acc:
         return
-    last = acc["history"][-1]
-    where = ", ".join(
-        f"{k} {v:g}" for k, v in last.items() if k not in ("error", "panel_error", "wake_error")
-    )
-    err = "not measured" if acc["error"] is None else f"{100 * acc['error']:.3g} %"
-    if acc["reached"]:
-        print(f"--accuracy {acc['tol']:g}: reached on the lattice with {where} (estimated "
-              f"{err})", file=sys.stderr)  # fmt: skip
-    else:
-        print(f"aerorom: --accuracy {acc['tol']:g} not reached: the lattice with {where} is the "
-              f"size limit of {acc['limit']} states (estimated error {err}); add --allow-large "
-              "to refine further", file=sys.stderr)  # fmt: skip
+    prefix = "--" if acc["reached"] else "aerorom: --"
+    print(prefix + acc["message"], file=sys.stderr)
