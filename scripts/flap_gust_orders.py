@@ -9,7 +9,7 @@ frequency-domain error of the flap and gust transfer functions at that order, fo
 input sets: the motions and the flap (5 inputs), the gust alone, and all six. The scalable
 methods run on the structured operator (never the dense ``A``). Run (a few minutes):
 
-    python scripts/flap_gust_orders.py [--json]
+    python scripts/flap_gust_orders.py [--json] [--layout resolved] [--methods balanced era]
 """
 
 from __future__ import annotations
@@ -29,15 +29,22 @@ CASES = {"motions+flap": INPUTS[:5], "gust": ["gust"], "all six": INPUTS}
 PAIRS = (("flap", "lift"), ("flap", "moment"), ("flap", "hinge_moment"), ("gust", "lift"))
 
 
-def orders(inputs: list[str], tol: float) -> list[dict]:
+def orders(
+    inputs: list[str], tol: float, layout: str = "uniform", methods: list[str] | None = None
+) -> list[dict]:
     """One row per method: order for ``tol``, its errors and time."""
-    lattice = VortexLattice(20, 200, hinge=0.6, inputs=inputs)
+    if layout == "uniform":
+        lattice = VortexLattice(20, 200, hinge=0.6, inputs=inputs)
+    else:  # the same 10-chord wake at the layout's spacing
+        lattice = VortexLattice(bound=20, hinge=0.6, inputs=inputs, layout=layout)
     full = lattice.statespace()
     k = np.linspace(0.0, 2.0, 81)
     pairs = [(i, o) for i, o in PAIRS if (i == "gust") == ("gust" in inputs) or i != "gust"]
     pairs = [(i, o) for i, o in pairs if i != "flap" or "delta" in inputs]
     rows = []
     for name, method in METHODS.items():
+        if methods and name not in methods:
+            continue
         options = {"n_hsv": 60} if method.scalable and name != "auto" else {}
         t0 = time.perf_counter()
         try:
@@ -68,13 +75,17 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--tol", type=float, default=0.01)
+    parser.add_argument("--layout", choices=("uniform", "resolved"), default="uniform")
+    parser.add_argument("--methods", nargs="+", choices=list(METHODS), help="default: all")
     args = parser.parse_args()
-    results = {case: orders(inputs, args.tol) for case, inputs in CASES.items()}
+    results = {
+        case: orders(inputs, args.tol, args.layout, args.methods) for case, inputs in CASES.items()
+    }
     if args.json:
         print(json.dumps({"tol": args.tol, "cases": results}, indent=2))
         return
     for case, rows in results.items():
-        print(f"\n{case}: M = 20, N_w = 200, hinge 0.6, tol {args.tol}")
+        print(f"\n{case}: M = 20 ({args.layout}), 10-chord wake, hinge 0.6, tol {args.tol}")
         print(f"{'method':18s} {'order':>5s} {'step err':>9s} {'freq err k<=2':>14s} {'s':>6s}")
         for r in rows:
             if r["order"] is None:

@@ -506,7 +506,9 @@ class Accuracy:
     def message(self) -> str:
         """One line saying what was reached."""
         size = level_size(self.model)
-        where = ", ".join(f"{k} {v}" for k, v in size.items())
+        where = ", ".join(
+            f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}" for k, v in size.items()
+        )
         err = "not measured" if not np.isfinite(self.error) else f"{100 * self.error:.3g} %"
         if self.reached:
             return f"accuracy {self.tol:g} reached on the lattice with {where} (estimated {err})"
