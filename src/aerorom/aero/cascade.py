@@ -423,6 +423,40 @@ class CascadeLattice(AeroModel):
         params["inputs"] = list(inputs)
         return CascadeLattice(**params)
 
+    def refined(self, factor: int) -> CascadeLattice:
+        """The same row on a lattice ``factor`` times finer: bound and wake vortices times
+        ``factor`` (the wake keeps its length); the far-wake closure follows the new lattice,
+        a given relaxation keeps its decay per unit time (``1 - (1 - beta)/factor``), as for
+        the isolated lattice (:func:`aerorom.cases.refinement.refined`).
+
+        Examples
+        --------
+        >>> fine = CascadeLattice(stagger=30.0, bound=10, wake=50).refined(2)
+        >>> fine.geometry.bound, fine.geometry.wake, fine.geometry.wake_length
+        (20, 100, 10.0)
+        """
+        p = self.parameters()
+        beta = p["relaxation"]
+        p.update(
+            bound=p["bound"] * int(factor),
+            wake=p["wake"] * int(factor),
+            relaxation=None if beta is None else 1.0 - (1.0 - beta) / int(factor),
+        )
+        return CascadeLattice(**p)
+
+    def lengthened(self, factor: int) -> CascadeLattice:
+        """The same row with its wake ``factor`` times longer (the far-wake closure follows
+        it; a given relaxation is kept).
+
+        Examples
+        --------
+        >>> CascadeLattice(bound=10, wake=50).lengthened(2).geometry.wake_length
+        20.0
+        """
+        p = self.parameters()
+        p.update(wake=p["wake"] * int(factor))
+        return CascadeLattice(**p)
+
     def with_gust(self) -> CascadeLattice:
         """This cascade with the ``gust`` input added (itself if it has one)."""
         return self if self.has_gust else self.with_inputs((*self._inputs, cv.GUST_INPUT))

@@ -231,7 +231,7 @@ def refinable(aero: Any) -> Any | None:
 def _driven(lattice: Any, structure: Any) -> Any:
     """The lattice with only the inputs the structure drives (no gust: it costs states)."""
     with_inputs = getattr(lattice, "with_inputs", None)
-    motions = structure.motion_map()
+    motions = attached(structure, lattice).motion_map()
     keep = [u for u in lattice.input_names if u in motions]
     if callable(with_inputs) and len(keep) != lattice.n_inputs:
         return with_inputs(keep)
@@ -250,15 +250,19 @@ def _failed(exc: Exception) -> dict[str, Any]:
     return {"status": "failed", "reason": str(exc)}
 
 
-def section_estimate(aero: Any, section: Any, blocks: dict[str, dict[str, Any]]) -> dict | None:
-    """The discretisation block of a section's flutter answer: the levels of the lattice
-    behind ``aero`` from the full model's flutter point (else the reduced model's, else the
-    reference's); ``None`` when ``aero`` is not a lattice; a ``reason`` when there is no
-    flutter point or a refined lattice finds no crossing near the coarser one's."""
+def section_estimate(
+    aero: Any, section: Any, blocks: dict[str, dict[str, Any]], reference: str = "theodorsen"
+) -> dict | None:
+    """The discretisation block of a section's (or a blade row's) flutter answer: the levels
+    of the lattice behind ``aero`` from the full model's flutter point (else the reduced
+    model's, else the ``reference`` block's); ``None`` when ``aero`` is not a lattice; a
+    ``reason`` when there is no flutter point or a refined lattice finds no crossing near the
+    coarser one's. Each level is flown with ``section`` as coupled to it
+    (:func:`attached`: a blade row takes the level's interblade phase pattern)."""
     lattice = refinable(aero)
     if lattice is None:
         return None
-    start = _first_point(blocks, ("full", "reduced", "theodorsen"))
+    start = _first_point(blocks, ("full", "reduced", reference))
     if start is None:
         return {"status": "no-flutter", "reason": "no flutter point to refine"}
     try:
@@ -281,7 +285,7 @@ def section_accuracy(
             f"{getattr(aero, 'kind', type(aero).__name__)}"
         )
     lattice = _driven(lattice, section)
-    loop = FrequencyLoop(lattice, section)
+    loop = FrequencyLoop(lattice, attached(section, lattice))
     start = None
     if reference.get("speed") and reference.get("frequency"):
         try:

@@ -197,16 +197,16 @@ def levels(model: Any, count: int = 3, ratio: int = RATIO) -> list[Any]:
 
 
 def level_size(model: Any) -> dict[str, Any]:
-    """The sizes that define a level: ``bound`` and ``wake`` (2-D), ``chordwise``,
-    ``spanwise`` and ``wake`` (3-D), and ``states``.
+    """The sizes that define a level: ``bound`` and ``wake`` (a 2-D lattice or cascade),
+    ``chordwise``, ``spanwise`` and ``wake`` (3-D), and ``states``.
 
     Examples
     --------
     >>> level_size(VortexLattice(bound=10, wake=40))
     {'bound': 10, 'wake': 40, 'wake_chords': 4.0, 'states': 50}
     """
-    if isinstance(model, VortexLattice):
-        g = model.geometry
+    g = getattr(model, "geometry", None)
+    if isinstance(g, VortexLatticeGeometry):  # the 2-D lattice and the cascade
         return {
             "bound": g.bound,
             "wake": g.wake,

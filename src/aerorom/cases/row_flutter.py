@@ -35,8 +35,11 @@ from aerorom.aeroelastic.coupling import AeroelasticSystem
 from aerorom.aeroelastic.sweep import DEFAULT_SPEEDS
 from aerorom.aeroelastic.theodorsen_flutter import theodorsen_divergence
 from aerorom.cases.blocks import certified_block, full_block
+from aerorom.cases.discretisation import section_accuracy, section_estimate
 from aerorom.cases.results import FlutterResult
+from aerorom.cases.section_flutter import size_line
 from aerorom.cases.settings import AERO_STATES
+from aerorom.limits import MAX_REFINED_STATES
 from aerorom.reduction.base import ReductionResult
 from aerorom.theory.cascade import cascade_loads
 
@@ -105,12 +108,19 @@ def row_flutter(
     truncate: Callable[[int], Any] | None = None,
     reduced: Any = None,
     full_given: tuple[Any, Any] | None = None,
+    discretisation: bool = False,
+    accuracy: float | None = None,
+    max_states: int | None = MAX_REFINED_STATES,
 ) -> FlutterResult:
     """Flutter and divergence of the tuned row ``row`` with the cascade model ``aero``
     (module docstring). ``truncate`` (``order -> ReductionResult`` of one balancing),
     ``reduced`` (a reduced model of ``aero``'s channels, used at its order) and
     ``full_given`` (the full coupled system and its search) are as for
     :func:`aerorom.cases.section_flutter.section_flutter`: a study shares them.
+    ``discretisation`` (off by default: it costs several times the answer) estimates the
+    full model's discretisation error on the cascade refined twice and four times and with
+    its wake twice and four times as long; ``accuracy`` refines the cascade first until that
+    estimate is at most ``accuracy`` (at most ``max_states`` states), as for a section.
 
     Examples
     --------
@@ -128,11 +138,23 @@ def row_flutter(
     t0 = time.perf_counter()
     seconds: dict[str, float] = {}
     v = np.asarray(DEFAULT_SPEEDS if speeds is None else list(speeds), dtype=float)
-    structure = row.for_model(aero)
     blade = row.blade
     exact = _exact(aero, blade)
     limit = speed_limit(blade, float(v[-1]), (exact["speed"], exact["divergence"]))
     seconds["reference"] = time.perf_counter() - t0
+    refined = None
+    if accuracy is not None:
+        if full_given is not None or reduced is not None or truncate is not None:
+            raise ValueError(
+                "accuracy refines the lattice: give no full_given, reduced or truncate"
+            )
+        t = time.perf_counter()
+        refined = section_accuracy(aero, row, exact, accuracy, max_states)
+        aero = refined.model
+        if model is not None:
+            model = {**aero.describe(), "size": size_line(aero)}
+        seconds["accuracy"] = time.perf_counter() - t
+    structure = row.for_model(aero)
     out: dict[str, dict[str, Any]] = {}
     if "exact" in blocks:
         out["exact"] = exact
@@ -179,6 +201,14 @@ def row_flutter(
         certificate = result.certificate
         if "full_search" not in details:
             details["full_search"] = result.search
+    estimate = None
+    if refined is not None:
+        estimate = refined.block()
+        details["accuracy"] = refined
+    elif discretisation:
+        t = time.perf_counter()
+        estimate = section_estimate(aero, row, out, reference="exact")
+        seconds["discretisation"] = time.perf_counter() - t
     seconds["total"] = time.perf_counter() - t0
     header = {
         "model": model if model is not None else aero.describe(),
@@ -187,7 +217,9 @@ def row_flutter(
         "phase": aero.phase,
         "coupled_dofs": list(structure.dofs),
     }
-    return FlutterResult(UNITS, out, "exact", header, sweep, seconds, certificate, details)
+    result = FlutterResult(UNITS, out, "exact", header, sweep, seconds, certificate, details)
+    result.discretisation = estimate
+    return result
 
 
 #: The workflow's entry point (:func:`aerorom.cases.flutter`).

@@ -86,7 +86,7 @@ SETTINGS: dict[str, dict[str, Any]] = {
 
 #: Whether each workflow estimates its discretisation error by default (it costs less than
 #: the answer: ``docs/discretisation.md``).
-ESTIMATE_BY_DEFAULT = {"section": True, "wing": True}
+ESTIMATE_BY_DEFAULT = {"section": True, "wing": True, "row": False}
 
 
 def workflow_name(model: str) -> str:
