@@ -1,12 +1,14 @@
-"""The two blocks every lattice flutter workflow shares: the full model's sweep and the
-reduced model certified against it.
+"""The blocks every lattice flutter workflow shares: the full model's sweep, the reduced
+model certified against it, and the full model's discretisation error.
 
 :func:`full_block` sweeps the full aeroelastic system (:func:`aerorom.aeroelastic.certify.
 flutter_search`) and records its point, states and divergence; :func:`certified_block` reduces
 the aerodynamics, sweeps the reduced system and certifies its flutter against the full one
-(:func:`aerorom.aeroelastic.certify.certified_flutter`). Each writes its entry of the
-workflow's ``out`` (the JSON blocks), ``sweep``, ``details`` and ``seconds``. Used by
-:mod:`aerorom.cases.section_flutter` and :mod:`aerorom.cases.row_flutter`.
+(:func:`aerorom.aeroelastic.certify.certified_flutter`); :func:`accuracy_lattice` refines the
+lattice first until its estimated error is below a tolerance, and :func:`estimate_block` is
+the estimate of the lattice's error (:mod:`aerorom.cases.discretisation`). Each writes its
+entry of the workflow's ``out`` (the JSON blocks), ``sweep``, ``details`` and ``seconds``.
+Used by :mod:`aerorom.cases.section_flutter` and :mod:`aerorom.cases.row_flutter`.
 """
 
 from __future__ import annotations
@@ -16,8 +18,53 @@ from collections.abc import Callable
 from typing import Any
 
 from aerorom.aeroelastic.certify import CertifiedFlutter, certified_flutter, flutter_search
+from aerorom.cases.discretisation import Accuracy, section_accuracy, section_estimate
 
-__all__ = ["certified_block", "full_block"]
+__all__ = ["accuracy_lattice", "certified_block", "estimate_block", "full_block"]
+
+
+def accuracy_lattice(
+    aero: Any,
+    structure: Any,
+    reference: dict[str, Any],
+    tol: float,
+    max_states: int | None,
+    seconds: dict[str, float],
+    given: tuple[Any, ...] = (),
+) -> Accuracy:
+    """The lattice behind ``aero`` refined until the flutter point's estimated relative
+    error is at most ``tol`` (:func:`aerorom.cases.discretisation.section_accuracy`, from the
+    ``reference`` block's point); ``given`` are the workflow's shared models (a full system,
+    a reduced model, a truncation), which a refined lattice cannot use."""
+    if any(g is not None for g in given):
+        raise ValueError("accuracy refines the lattice: give no full_given, reduced or truncate")
+    t = time.perf_counter()
+    refined = section_accuracy(aero, structure, reference, tol, max_states)
+    seconds["accuracy"] = time.perf_counter() - t
+    return refined
+
+
+def estimate_block(
+    aero: Any,
+    structure: Any,
+    refined: Accuracy | None,
+    discretisation: bool,
+    record: tuple[dict, dict, dict, dict],
+    reference: str,
+) -> dict[str, Any] | None:
+    """The discretisation block of the answer: that of the lattice ``accuracy`` reached, else
+    (with ``discretisation``) the estimate from the full model's flutter point
+    (:func:`aerorom.cases.discretisation.section_estimate`), else ``None``."""
+    out, _, details, seconds = record
+    if refined is not None:
+        details["accuracy"] = refined
+        return refined.block()
+    if not discretisation:
+        return None
+    t = time.perf_counter()
+    estimate = section_estimate(aero, structure, out, reference=reference)
+    seconds["discretisation"] = time.perf_counter() - t
+    return estimate
 
 
 def full_block(

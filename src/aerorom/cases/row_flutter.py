@@ -34,8 +34,7 @@ from aerorom.aeroelastic.certify import speed_limit
 from aerorom.aeroelastic.coupling import AeroelasticSystem
 from aerorom.aeroelastic.sweep import DEFAULT_SPEEDS
 from aerorom.aeroelastic.theodorsen_flutter import theodorsen_divergence
-from aerorom.cases.blocks import certified_block, full_block
-from aerorom.cases.discretisation import section_accuracy, section_estimate
+from aerorom.cases.blocks import accuracy_lattice, certified_block, estimate_block, full_block
 from aerorom.cases.results import FlutterResult
 from aerorom.cases.section_flutter import size_line
 from aerorom.cases.settings import AERO_STATES
@@ -144,16 +143,11 @@ def row_flutter(
     seconds["reference"] = time.perf_counter() - t0
     refined = None
     if accuracy is not None:
-        if full_given is not None or reduced is not None or truncate is not None:
-            raise ValueError(
-                "accuracy refines the lattice: give no full_given, reduced or truncate"
-            )
-        t = time.perf_counter()
-        refined = section_accuracy(aero, row, exact, accuracy, max_states)
+        given = (full_given, reduced, truncate)
+        refined = accuracy_lattice(aero, row, exact, accuracy, max_states, seconds, given)
         aero = refined.model
         if model is not None:
             model = {**aero.describe(), "size": size_line(aero)}
-        seconds["accuracy"] = time.perf_counter() - t
     structure = row.for_model(aero)
     out: dict[str, dict[str, Any]] = {}
     if "exact" in blocks:
@@ -201,14 +195,7 @@ def row_flutter(
         certificate = result.certificate
         if "full_search" not in details:
             details["full_search"] = result.search
-    estimate = None
-    if refined is not None:
-        estimate = refined.block()
-        details["accuracy"] = refined
-    elif discretisation:
-        t = time.perf_counter()
-        estimate = section_estimate(aero, row, out, reference="exact")
-        seconds["discretisation"] = time.perf_counter() - t
+    estimate = estimate_block(aero, row, refined, discretisation, record, "exact")
     seconds["total"] = time.perf_counter() - t0
     header = {
         "model": model if model is not None else aero.describe(),

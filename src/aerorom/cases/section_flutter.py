@@ -31,8 +31,7 @@ from aerorom.aeroelastic.certify import flutter_search, speed_limit
 from aerorom.aeroelastic.coupling import AeroelasticSystem
 from aerorom.aeroelastic.sweep import DEFAULT_SPEEDS
 from aerorom.aeroelastic.theodorsen_flutter import theodorsen_divergence, theodorsen_flutter
-from aerorom.cases.blocks import certified_block, full_block
-from aerorom.cases.discretisation import section_accuracy, section_estimate
+from aerorom.cases.blocks import accuracy_lattice, certified_block, estimate_block, full_block
 from aerorom.cases.results import FlutterResult
 from aerorom.cases.settings import AERO_STATES
 from aerorom.limits import MAX_REFINED_STATES
@@ -156,16 +155,11 @@ def section_flutter(
     seconds["reference"] = time.perf_counter() - t0
     refined = None
     if accuracy is not None:
-        if full_given is not None or reduced is not None or truncate is not None:
-            raise ValueError(
-                "accuracy refines the lattice: give no full_given, reduced or truncate"
-            )
-        t = time.perf_counter()
-        refined = section_accuracy(aero, section, theo, accuracy, max_states)
+        given = (full_given, reduced, truncate)
+        refined = accuracy_lattice(aero, section, theo, accuracy, max_states, seconds, given)
         aero = refined.model
         if model is not None:
             model = {**_describe(aero), "size": size_line(aero)}
-        seconds["accuracy"] = time.perf_counter() - t
     need_full = "full" in blocks or ("reduced" in blocks and reduced is None)
     full = None
     if full_given is None and (need_full or aero_states == "auto"):
@@ -221,14 +215,7 @@ def section_flutter(
                 truncate,
                 record,
             ).certificate
-    estimate = None
-    if refined is not None:
-        estimate = refined.block()
-        details["accuracy"] = refined
-    elif discretisation:
-        t = time.perf_counter()
-        estimate = section_estimate(aero, section, out)
-        seconds["discretisation"] = time.perf_counter() - t
+    estimate = estimate_block(aero, section, refined, discretisation, record, "theodorsen")
     seconds["total"] = time.perf_counter() - t0
     header = {
         "model": model if model is not None else _describe(aero),
