@@ -53,6 +53,8 @@ __all__ = [
     "LEVELS",
     "Accuracy",
     "Levels",
+    "estimate_point",
+    "flutter_estimate",
     "flutter_levels",
     "gust_levels",
     "indicial_levels",
@@ -449,6 +451,52 @@ def gust_levels(
         return out
 
     return Levels(gusty, value)
+
+
+def flutter_estimate(
+    workflow: str, aero: Any, structure: Any, blocks: dict[str, dict[str, Any]]
+) -> dict | None:
+    """The discretisation block of a flutter answer of the workflow named ``workflow``
+    (``section``, ``row`` or ``wing``; ``None`` for the others, which have no lattice to
+    refine): :func:`section_estimate` or :func:`wing_estimate` from the answer's ``blocks``.
+
+    Examples
+    --------
+    >>> from aerorom import VortexLattice
+    >>> from aerorom.structures import TypicalSection
+    >>> b = flutter_estimate("section", VortexLattice(bound=10, wake=100), TypicalSection(),
+    ...                      {"full": {"speed": 2.0, "frequency": 0.61}})
+    >>> estimate_point(b)["status"], round(estimate_point(b)["speed_error"], 3)  # V_F 0.8 % high
+    ('measured', 0.008)
+    """
+    if workflow == "wing":
+        return wing_estimate(aero, structure, blocks)
+    reference = {"section": "theodorsen", "row": "exact"}.get(workflow)
+    if reference is None:
+        return None
+    return section_estimate(aero, structure, blocks, reference=reference)
+
+
+def estimate_point(block: dict[str, Any] | None) -> dict[str, Any]:
+    """The columns a study keeps of a flutter answer's discretisation block: the estimated
+    relative errors ``speed_error`` and ``frequency_error`` (``error / estimate``, signed:
+    positive when the lattice's answer is above the converged one), the measured ``order``
+    and the ``status`` of the speed's estimate (the block's ``status`` when it has no
+    speed, e.g. ``no-flutter``)."""
+    block = block or {}
+
+    def relative(q: dict[str, Any] | None) -> float | None:
+        if not q or q.get("error") is None or not q.get("estimate"):
+            return None
+        return float(q["error"]) / float(q["estimate"])
+
+    speed = block.get("speed")
+    return {
+        "speed_error": relative(speed),
+        "frequency_error": relative(block.get("frequency")),
+        "order": None if not speed else speed.get("order"),
+        "status": (speed or {}).get("status", block.get("status")),
+    }
 
 
 # ---------------------------------------------------------------------- accuracy

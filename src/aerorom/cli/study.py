@@ -30,7 +30,7 @@ from aerorom.cli.flutter import (
 from aerorom.cli.models import DEFAULT_MODEL, add_model_options, build_case_from_args
 from aerorom.cli.options import OutputPath, figure_file, int_at_least
 from aerorom.studies import AERO_MODELS, Study, monte_carlo, parse_axis, run_study
-from aerorom.studies.spec import MAX_POINTS, STUDY_STATES, study_schema
+from aerorom.studies.spec import ESTIMATE_BLOCK, MAX_POINTS, STUDY_STATES, study_schema
 
 __all__ = ["add_parser", "parse_sample", "run"]
 
@@ -144,6 +144,16 @@ def add_parser(subparsers: Any, model: str = DEFAULT_MODEL) -> argparse.Argument
         default=["reduced"],
         help=f"blocks evaluated at each point: {', '.join(blocks)} (default: reduced)",
     )
+    if workflow in ("section", "row", "wing"):  # the workflows whose lattice refines
+        m.add_argument(
+            "--estimate-error",
+            action="store_true",
+            help="estimate each point's discretisation error too (the full model's flutter on "
+            "the lattice refined twice and four times and its wake twice and four times as "
+            "long): columns discretisation_speed_error, discretisation_frequency_error "
+            "(relative), discretisation_order, discretisation_status; several flutter "
+            "searches per point (`aerorom docs discretisation`) (default: off)",
+        )
     m.add_argument(
         "--speeds",
         type=speeds_type(workflow),
@@ -220,6 +230,7 @@ def _study(args: argparse.Namespace) -> Study:
         "speeds": tuple(speeds_for(args.speeds, args._workflow).tolist()),
         "model": args.model,
         "allow_large": args.allow_large,
+        "estimate": bool(getattr(args, "estimate_error", False)),
     }
     schema = study_schema(args.model)
     if args.points is not None:
@@ -410,6 +421,8 @@ def _print(study: Study, result) -> None:
     ref = study.reference
     checked = [m for m in ("reduced", "full") if m in study.aero and ref in study.aero]
     header += [f"{m} vs {ref} (%)" for m in checked]
+    if study.estimate:
+        header += [f"disc. {v} (%)", f"disc. {w} (%)"]
     rows = []
     for r in result.records[:50]:
         row = [r["point"][a] for a in axes]
@@ -421,6 +434,10 @@ def _print(study: Study, result) -> None:
             speed = (r.get(m) or {}).get("speed")
             ok = speed is not None and exact is not None
             row.append(100.0 * (speed / exact - 1.0) if ok else "-")
+        if study.estimate:
+            est = r.get(ESTIMATE_BLOCK) or {}
+            for q in ("speed_error", "frequency_error"):
+                row.append("-" if est.get(q) is None else 100.0 * est[q])
         rows.append(row)
     print_table(rows, header)
     if result.n_points > 50:

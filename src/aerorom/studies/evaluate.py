@@ -26,9 +26,10 @@ from typing import Any
 
 from aerorom.aero import MODELS
 from aerorom.cases import build_case, flutter
+from aerorom.cases.discretisation import estimate_point, flutter_estimate
 from aerorom.cases.section_flutter import section_flutter
 from aerorom.cases.wing_flutter import reduce_projected
-from aerorom.studies.spec import DEFAULT_MODEL, DENSE_WORKFLOWS, workflow
+from aerorom.studies.spec import DEFAULT_MODEL, DENSE_WORKFLOWS, ESTIMATE_BLOCK, workflow
 
 __all__ = ["SharedModels", "build_models", "evaluate_batch", "evaluate_point"]
 
@@ -144,8 +145,11 @@ def evaluate_point(
     aero: Sequence[str],
     speeds: Sequence[float],
     model: str = DEFAULT_MODEL,
+    estimate: bool = False,
 ) -> dict[str, Any]:
-    """Flutter and divergence of one point for each block in ``aero``.
+    """Flutter and divergence of one point for each block in ``aero``; with ``estimate``
+    also ``"discretisation"``, the estimated error of the point's full-model flutter
+    (:func:`aerorom.cases.discretisation.estimate_point`).
 
     Returns ``{"reduced": {...}, "full": {...}, "<reference>": {...}}`` (the blocks asked
     for), each with ``speed``, ``frequency``, ``divergence``, ``states`` and (for the
@@ -193,7 +197,13 @@ def evaluate_point(
         )
     else:
         result = flutter(case.model, case.structure, reduced=models.reduced, **settings)
-    return {name: result.point(name) for name in aero}
+    out = {name: result.point(name) for name in aero}
+    if estimate:  # on the point's lattice itself (a shared dense model does not refine)
+        block = flutter_estimate(name, case.model, case.structure, result.blocks)
+        if block is None:
+            raise ValueError(f"model {model} has no lattice to refine: no estimate")
+        out[ESTIMATE_BLOCK] = estimate_point(block)
+    return out
 
 
 def _stage(model: str) -> str:
@@ -217,8 +227,10 @@ def evaluate_batch(
     aero: Sequence[str],
     speeds: Sequence[float],
     model: str = DEFAULT_MODEL,
+    estimate: bool = False,
 ) -> list[dict[str, Any]]:
-    """Evaluate ``(index, key, point)`` items that share ``models``; one record per item.
+    """Evaluate ``(index, key, point)`` items that share ``models``; one record per item
+    (``estimate``: with each point's discretisation estimate, :func:`evaluate_point`).
 
     A record is ``{"index", "key", "point", <blocks>, "error", "seconds", "worker"}``; a
     point that raises gets ``error = "<stage>: <Exception>: <message>"`` and the batch goes
@@ -229,14 +241,14 @@ def evaluate_batch(
     for index, key, point in items:
         t0 = time.perf_counter()
         record: dict[str, Any] = {"index": int(index), "key": key, "point": dict(point)}
-        record["error"] = _evaluate_into(record, point, models, aero, speeds, model)
+        record["error"] = _evaluate_into(record, point, models, aero, speeds, model, estimate)
         record["seconds"] = time.perf_counter() - t0
         record["worker"] = worker
         records.append(record)
     return records
 
 
-def _evaluate_into(record, point, models, aero, speeds, model) -> str | None:
+def _evaluate_into(record, point, models, aero, speeds, model, estimate=False) -> str | None:
     """Add the blocks of ``point`` to ``record``; the error text, or None."""
     if models.error is not None:
         return f"aerodynamic model: {models.error}"
@@ -252,7 +264,7 @@ def _evaluate_into(record, point, models, aero, speeds, model) -> str | None:
         return f"{_stage(model)}: {_error_text(exc)}"
     del case
     try:
-        record.update(evaluate_point(point, models, aero, speeds, model))
+        record.update(evaluate_point(point, models, aero, speeds, model, estimate))
     except Exception as exc:
         return f"flutter: {_error_text(exc)}"
     return None

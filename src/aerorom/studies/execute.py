@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from aerorom.studies.evaluate import build_models, evaluate_batch
-from aerorom.studies.spec import Study
+from aerorom.studies.spec import ESTIMATE_BLOCK, Study
 from aerorom.studies.store import Checkpoint, checkpoint_path, records_frame, write_frame
 
 __all__ = ["StudyResult", "machine_workers", "run_study"]
@@ -93,7 +93,8 @@ class StudyResult:
     def frame(self):
         """The results as a :class:`pandas.DataFrame` (see
         :func:`aerorom.studies.store.records_frame`)."""
-        return records_frame(self.records, self.study.aero, self.study.parameters)
+        study = self.study
+        return records_frame(self.records, study.aero, study.parameters, study.estimate)
 
     def to_json(self) -> dict[str, Any]:
         """``{"n_points", "n_failed", "n_computed", "n_resumed", "seconds", "points"}``; each
@@ -101,7 +102,8 @@ class StudyResult:
         points = []
         for r in self.records:
             p = dict(r["point"])
-            p.update({m: r[m] for m in self.study.aero if m in r})
+            blocks = (*self.study.aero, ESTIMATE_BLOCK) if self.study.estimate else self.study.aero
+            p.update({m: r[m] for m in blocks if m in r})
             if r.get("error"):
                 p["error"] = r["error"]
             points.append(p)
@@ -190,7 +192,11 @@ def _run_sync(study, batches, on_records) -> None:
             models[gkey] = build_models(values, need, study.model)
         for i in indices:
             items = _items(study, [i])
-            on_records(evaluate_batch(items, models[gkey], study.aero, study.speeds, study.model))
+            on_records(
+                evaluate_batch(
+                    items, models[gkey], study.aero, study.speeds, study.model, study.estimate
+                )
+            )
 
 
 def _connect(scheduler: Any, workers: int | None, blas_threads: int | None):
@@ -265,6 +271,7 @@ def _run_dask(study, todo, on_records, scheduler, workers, blas_threads, batch_s
                 study.aero,
                 study.speeds,
                 study.model,
+                study.estimate,
                 key=f"aerorom-points-{token}-{indices[0]}",
             )
             batch_of[fut] = (gkey, indices)

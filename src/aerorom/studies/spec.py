@@ -306,6 +306,10 @@ def _complete(
     return {k: _plain(v) for k, v in out.items()}
 
 
+#: The block of a point's discretisation estimate (:attr:`Study.estimate`).
+ESTIMATE_BLOCK = "discretisation"
+
+
 @dataclass(frozen=True)
 class Study:
     """A parametric flutter study: its model, its points and what to compute at each.
@@ -332,6 +336,13 @@ class Study:
         The model (:data:`aerorom.aero.MODELS`), default the 2-D lattice.
     allow_large : bool
         Lift the limit of :data:`MAX_POINTS` points.
+    estimate : bool
+        Estimate each point's discretisation error too (the flutter point on the lattice
+        refined twice and four times and with its wake twice and four times as long,
+        :func:`aerorom.cases.discretisation.flutter_estimate`): the table gains the columns
+        ``discretisation_speed_error``, ``discretisation_frequency_error`` (relative),
+        ``discretisation_order`` and ``discretisation_status``. Off by default: it costs
+        several flutter searches per point.
 
     Examples
     --------
@@ -346,6 +357,7 @@ class Study:
     axes: tuple[str, ...] = ()
     model: str = DEFAULT_MODEL
     allow_large: bool = False
+    estimate: bool = False
     _keys: tuple[str, ...] = field(default=(), repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -364,6 +376,9 @@ class Study:
             raise ValueError("speeds must be at least two finite speeds > 0")
         if np.any(np.diff(v) <= 0):
             raise ValueError("speeds must be increasing")
+        if not isinstance(self.estimate, bool | np.bool_):
+            raise ValueError(f"estimate must be True or False, got {self.estimate!r}")
+        object.__setattr__(self, "estimate", bool(self.estimate))
         if not self.points:
             raise ValueError("a study needs at least one point")
         if len(self.points) > MAX_POINTS and not self.allow_large:
@@ -397,6 +412,7 @@ class Study:
         speeds: Iterable[float] | None = None,
         model: str = DEFAULT_MODEL,
         allow_large: bool = False,
+        estimate: bool = False,
     ) -> Study:
         """The Cartesian product of ``axes`` (name -> values), other parameters from
         ``base`` or the defaults."""
@@ -418,6 +434,7 @@ class Study:
             tuple(names),
             model,
             allow_large,
+            estimate,
         )
 
     @classmethod
@@ -429,6 +446,7 @@ class Study:
         speeds: Iterable[float] | None = None,
         model: str = DEFAULT_MODEL,
         allow_large: bool = False,
+        estimate: bool = False,
     ) -> Study:
         """A study over explicit points: dicts, or a DataFrame with one row per point and
         one column per parameter (extra columns are refused)."""
@@ -445,6 +463,7 @@ class Study:
             tuple(names),
             model,
             allow_large,
+            estimate,
         )
 
     # ------------------------------------------------------------------ queries
@@ -478,8 +497,12 @@ class Study:
         return _rom_fields(self.model)
 
     def settings(self) -> dict[str, Any]:
-        """The settings shared by all points: ``model``, ``aero`` and ``speeds``."""
-        return {"model": self.model, "aero": list(self.aero), "speeds": list(self.speeds)}
+        """The settings shared by all points: ``model``, ``aero``, ``speeds`` and, when the
+        points estimate their discretisation error, ``estimate``."""
+        out = {"model": self.model, "aero": list(self.aero), "speeds": list(self.speeds)}
+        if self.estimate:  # the keys of a study without the estimate are as they were
+            out["estimate"] = True
+        return out
 
     def groups(self) -> dict[tuple, list[int]]:
         """Point indices by :meth:`rom_fields`, in the order of first appearance; each group

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from aerorom.io import append_file, atomic_write, write_target
-from aerorom.studies.spec import PARAMETERS
+from aerorom.studies.spec import ESTIMATE_BLOCK, PARAMETERS
 from aerorom.util import jsonable
 
 __all__ = [
@@ -40,10 +40,13 @@ BLOCK_COLUMNS: dict[str, tuple[str, ...]] = {
     "theodorsen": ("speed", "frequency", "divergence"),
     "strip": ("speed", "frequency", "mode"),
     "exact": ("speed", "frequency", "divergence"),
+    # the full model's estimated discretisation error, relative (Study.estimate)
+    ESTIMATE_BLOCK: ("speed_error", "frequency_error", "order", "status"),
 }
 #: The reference blocks: the others are compared with them, ``<block>_speed_vs_<reference>``.
 REFERENCES = ("theodorsen", "strip", "exact")
 _INTEGER_RESULTS = ("mode", "states")
+_TEXT_RESULTS = ("status",)
 _FORMATS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet"}
 
 
@@ -140,13 +143,15 @@ def records_frame(
     records: Sequence[dict[str, Any]],
     aero: Sequence[str],
     parameters: Sequence[str] = tuple(PARAMETERS),
+    estimate: bool = False,
 ):
     """The table of a study: one row per record (index ``point``), the ``parameters``, then
     ``<block>_<quantity>`` for each block in ``aero``, with the reference's
     ``<block>_speed_vs_<reference> = V_F / V_F,reference - 1`` for the reduced and full
     models (reference ``theodorsen``, ``strip`` or a blade row's ``exact``), then
     ``error``, ``seconds``, ``worker`` and ``key``. Missing results are NaN (``<NA>`` in the
-    integer columns).
+    integer columns). With ``estimate`` the ``discretisation_*`` columns of each point's
+    estimated discretisation error follow the blocks.
 
     Examples
     --------
@@ -160,24 +165,27 @@ def records_frame(
     import pandas as pd
 
     parameters = list(parameters)
+    blocks = [*aero, ESTIMATE_BLOCK] if estimate else list(aero)
     rows = []
     for r in records:
         row: dict[str, Any] = {"point": r.get("index")}
         point = r.get("point", {})
         row.update({p: point.get(p) for p in parameters})
-        for block in aero:
+        for block in blocks:
             values = r.get(block) or {}
             for q in BLOCK_COLUMNS[block]:
                 row[f"{block}_{q}"] = values.get(q)
         row.update({c: r.get(c) for c in ("error", "seconds", "worker", "key")})
         rows.append(row)
     columns = ["point", *parameters]
-    columns += [f"{b}_{q}" for b in aero for q in BLOCK_COLUMNS[b]]
+    columns += [f"{b}_{q}" for b in blocks for q in BLOCK_COLUMNS[b]]
     columns += ["error", "seconds", "worker", "key"]
     df = pd.DataFrame(rows, columns=columns).set_index("point")
     for c in df.columns:
         block, _, quantity = c.partition("_")
-        if block in BLOCK_COLUMNS and quantity in BLOCK_COLUMNS[block]:
+        if quantity in _TEXT_RESULTS:
+            df[c] = df[c].astype(object)
+        elif block in BLOCK_COLUMNS and quantity in BLOCK_COLUMNS[block]:
             df[c] = pd.to_numeric(df[c], errors="coerce")
             if quantity in _INTEGER_RESULTS:
                 df[c] = df[c].astype("Int64")
