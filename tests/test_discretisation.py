@@ -25,12 +25,11 @@ from aerorom.aeroelastic.gust_response import (
 )
 from aerorom.aeroelastic.gust_study import compare_gust
 from aerorom.cases import section_flutter
+from aerorom.cases.accuracy import Accuracy, refine_to_accuracy
 from aerorom.cases.discretisation import (
-    Accuracy,
     flutter_levels,
     gust_levels,
     indicial_levels,
-    refine_to_accuracy,
     response_levels,
 )
 from aerorom.cases.gust import gust_response

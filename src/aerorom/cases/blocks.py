@@ -18,7 +18,8 @@ from collections.abc import Callable
 from typing import Any
 
 from aerorom.aeroelastic.certify import CertifiedFlutter, certified_flutter, flutter_search
-from aerorom.cases.discretisation import Accuracy, section_accuracy, section_estimate
+from aerorom.cases.accuracy import Accuracy, section_accuracy
+from aerorom.cases.discretisation import section_estimate
 
 __all__ = ["accuracy_lattice", "certified_block", "estimate_block", "full_block"]
 
@@ -33,7 +34,7 @@ def accuracy_lattice(
     given: tuple[Any, ...] = (),
 ) -> Accuracy:
     """The lattice behind ``aero`` refined until the flutter point's estimated relative
-    error is at most ``tol`` (:func:`aerorom.cases.discretisation.section_accuracy`, from the
+    error is at most ``tol`` (:func:`aerorom.cases.accuracy.section_accuracy`, from the
     ``reference`` block's point); ``given`` are the workflow's shared models (a full system,
     a reduced model, a truncation), which a refined lattice cannot use."""
     if any(g is not None for g in given):

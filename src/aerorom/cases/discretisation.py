@@ -20,17 +20,16 @@ frequency_loop.FrequencyLoop`), which the full dense model reproduces to roundin
   each lattice's step, by FFT) and RMS in turbulence (the same quadrature as
   :func:`aerorom.aeroelastic.gust_response.rms_response`).
 
-:func:`refine_to_accuracy` refines the chosen lattice until the estimated error is below a
-tolerance or a size limit is reached. Each function returns the JSON block
+:func:`aerorom.cases.accuracy.refine_to_accuracy` refines the chosen lattice until the
+estimated error is below a tolerance or a size limit is reached. Each function returns the
+JSON block
 ``{"levels", QUANTITY: {"estimate", "error", "relative_error", "order", "status", "levels"}}``
 (``docs/json.md``).
 """
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -47,11 +46,9 @@ from aerorom.cases.refinement import (
     refined,
     richardson,
 )
-from aerorom.limits import MAX_REFINED_STATES
 
 __all__ = [
     "LEVELS",
-    "Accuracy",
     "Levels",
     "estimate_point",
     "flutter_estimate",
@@ -59,9 +56,7 @@ __all__ = [
     "gust_levels",
     "indicial_levels",
     "refinable",
-    "refine_to_accuracy",
     "response_levels",
-    "section_accuracy",
     "section_estimate",
     "wing_estimate",
 ]
@@ -273,32 +268,6 @@ def section_estimate(
         return _failed(exc)
 
 
-def section_accuracy(
-    aero: Any, section: Any, reference: dict[str, Any], tol: float, max_states: int | None
-) -> Accuracy:
-    """Refine the lattice behind ``aero`` until the flutter speed's and frequency's
-    estimated relative errors are at most ``tol`` (:func:`refine_to_accuracy`), starting
-    from the lattice's crossing nearest the exact ``reference`` (else its lowest, by the
-    k-method)."""
-    lattice = refinable(aero)
-    if lattice is None:
-        raise ValueError(
-            f"accuracy needs a lattice model (its panels are refined), got "
-            f"{getattr(aero, 'kind', type(aero).__name__)}"
-        )
-    lattice = _driven(lattice, section)
-    loop = FrequencyLoop(lattice, attached(section, lattice))
-    start = None
-    if reference.get("speed") and reference.get("frequency"):
-        try:
-            start = loop.flutter_near(reference["speed"], reference["frequency"])
-        except ValueError:
-            start = None
-    if start is None:
-        start = loop.lowest_flutter()
-    return refine_to_accuracy(flutter_levels(lattice, section, *start), tol, max_states=max_states)
-
-
 def wing_estimate(wing: Any, structure: Any, blocks: dict[str, dict[str, Any]]) -> dict | None:
     """The discretisation block of a wing's flutter answer (m/s, rad/s): the levels of the
     UVLM (chordwise and spanwise panels and wake rows doubled, then quadrupled) from the full
@@ -497,136 +466,3 @@ def estimate_point(block: dict[str, Any] | None) -> dict[str, Any]:
         "order": None if not speed else speed.get("order"),
         "status": (speed or {}).get("status", block.get("status")),
     }
-
-
-# ---------------------------------------------------------------------- accuracy
-@dataclass
-class Accuracy:
-    """The outcome of :func:`refine_to_accuracy`.
-
-    Attributes
-    ----------
-    model : AeroModel
-        The lattice reached (the chosen one refined ``RATIO**level`` times).
-    level : int
-        How many refinements of the panels.
-    reached : bool
-        Whether the estimated error is at most the tolerance.
-    error : float
-        The largest estimated relative error of the answer on ``model``.
-    tol : float
-        The tolerance.
-    limit : int or None
-        The size limit that stopped the refinement (``None`` if it did not).
-    history : list of dict
-        Each lattice tried: its sizes and estimated relative errors (``error``, the sum of
-        ``panel_error`` and ``wake_error``).
-    seconds : float
-        Time spent on the estimates.
-    """
-
-    model: Any
-    level: int
-    reached: bool
-    error: float
-    tol: float
-    limit: int | None = None
-    history: list[dict[str, Any]] = field(default_factory=list)
-    seconds: float = 0.0
-    levels: Levels | None = field(default=None, repr=False)
-    #: How many times the wake was lengthened.
-    wake_level: int = 0
-
-    def block(self) -> dict[str, Any]:
-        """The discretisation block of the lattice reached, with ``accuracy``."""
-        return {**self.levels.block(self.level, self.wake_level), "accuracy": self.as_dict()}
-
-    def as_dict(self) -> dict[str, Any]:
-        """JSON fields: ``tol``, ``reached``, ``error``, ``level``, ``wake_level``, ``limit``,
-        ``history`` and the one-line ``message``."""
-        return {
-            "tol": self.tol,
-            "reached": self.reached,
-            "error": None if not np.isfinite(self.error) else self.error,
-            "level": self.level,
-            "wake_level": self.wake_level,
-            "limit": self.limit,
-            "history": self.history,
-            "message": self.message(),
-        }
-
-    def message(self) -> str:
-        """One line saying what was reached."""
-        size = level_size(self.model)
-        where = ", ".join(
-            f"{k} {v:g}" if isinstance(v, float) else f"{k} {v}" for k, v in size.items()
-        )
-        err = "not measured" if not np.isfinite(self.error) else f"{100 * self.error:.3g} %"
-        if self.reached:
-            return f"accuracy {self.tol:g} reached on the lattice with {where} (estimated {err})"
-        return (
-            f"accuracy {self.tol:g} not reached: the lattice with {where} is the size limit of "
-            f"{self.limit} states for the refined lattices (estimated error {err}); add "
-            f"--allow-large to refine further{_faster_layout(self.model)}"
-        )
-
-
-def _faster_layout(model: Any) -> str:
-    """The advice for a flapped lattice on equal panels, whose errors are first order and
-    large at a high reduced frequency: the ``resolved`` layout converges faster."""
-    geometry = getattr(model, "geometry", None)
-    if getattr(geometry, "hinge", None) is None or getattr(geometry, "layout", None) != "uniform":
-        return ""
-    return (
-        ", or --layout resolved, which converges faster with a flap (aerorom docs discretisation)"
-    )
-
-
-def refine_to_accuracy(
-    levels: Levels,
-    tol: float,
-    *,
-    max_states: int | None = MAX_REFINED_STATES,
-) -> Accuracy:
-    """Refine the chosen lattice until the answer's estimated relative error (the panels'
-    and the wake's, summed; an array's point by point or relative to its peak,
-    :attr:`Levels.pointwise`) is at most ``tol``: each step doubles the panels (with the
-    wake's step) if their error is above ``tol / 2`` and the wake's length if its error is,
-    until the next lattice would have more than ``max_states`` states (``None``: no limit).
-
-    Examples
-    --------
-    >>> from aerorom import VortexLattice
-    >>> from aerorom.structures import TypicalSection
-    >>> acc = refine_to_accuracy(flutter_levels(VortexLattice(bound=10, wake=100),
-    ...                                         TypicalSection(), 2.0, 0.61), 0.01)
-    >>> acc.reached, (acc.level, acc.wake_level), [h["bound"] for h in acc.history]
-    (True, (2, 0), [10, 20, 40])
-    """
-    if not (isinstance(tol, float | int) and np.isfinite(tol) and tol > 0):
-        raise ValueError(f"tol must be a finite number > 0, got {tol!r}")
-    t0 = time.perf_counter()
-    history: list[dict[str, Any]] = []
-    a = b = 0
-    while True:
-        parts = largest_error(levels.estimates(a, b), levels.pointwise)
-        err = parts["panels"] + parts["wake"]
-        history.append(
-            {
-                **level_size(levels.model(a, b)),
-                "error": err,
-                "panel_error": parts["panels"],
-                "wake_error": parts["wake"],
-            }
-        )
-        done = dict(levels=levels, wake_level=b)
-        if err <= tol:
-            return Accuracy(levels.model(a, b), a, True, err, float(tol), None, history,
-                            time.perf_counter() - t0, **done)  # fmt: skip
-        step_a = 1 if parts["panels"] > 0.5 * tol or parts["wake"] <= 0.5 * tol else 0
-        step_b = 1 if parts["wake"] > 0.5 * tol else 0
-        nxt = levels.model(a + step_a, b + step_b)
-        if max_states is not None and nxt.n_states > max_states:
-            return Accuracy(levels.model(a, b), a, False, err, float(tol), int(max_states),
-                            history, time.perf_counter() - t0, **done)  # fmt: skip
-        a, b = a + step_a, b + step_b

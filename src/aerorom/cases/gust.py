@@ -13,7 +13,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from aerorom.aeroelastic.gust_study import compare_gust
-from aerorom.cases.discretisation import gust_levels, refinable, refine_to_accuracy
+from aerorom.cases.accuracy import refine_to_accuracy
+from aerorom.cases.discretisation import gust_levels, refinable
 from aerorom.limits import MAX_REFINED_STATES
 from aerorom.methods import method_named
 

@@ -23,10 +23,10 @@ from typing import Any
 
 import numpy as np
 
+from aerorom.cases.accuracy import refine_to_accuracy
 from aerorom.cases.discretisation import (
     indicial_levels,
     refinable,
-    refine_to_accuracy,
     response_levels,
 )
 from aerorom.cases.motions import _motion, driven_model

@@ -125,7 +125,7 @@ def section_flutter(
     accuracy : float, optional
         Refine the lattice first, by factors of two, until the estimated relative error of
         the flutter speed and frequency is at most ``accuracy``
-        (:func:`aerorom.cases.discretisation.refine_to_accuracy`); every block is then
+        (:func:`aerorom.cases.accuracy.refine_to_accuracy`); every block is then
         computed on the refined lattice.
     max_states : int or None
         The largest lattice ``accuracy`` refines to (default

@@ -38,10 +38,10 @@ from aerorom.aeroelastic.modal_projection import project_on_structure
 from aerorom.aeroelastic.search import LIMIT_FACTOR, flutter_search
 from aerorom.aeroelastic.strip_theory import StripTheory
 from aerorom.aeroelastic.wing_flutter import WingSweep, check_speeds
+from aerorom.cases.accuracy import refine_to_accuracy
 from aerorom.cases.discretisation import (
     attached,
     flutter_levels,
-    refine_to_accuracy,
     wing_estimate,
 )
 from aerorom.cases.results import FlutterResult
