@@ -20,7 +20,7 @@ the flutter or divergence speed lies below the sweep). See ``docs/aeroelasticity
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -81,9 +81,17 @@ class FlutterSearch:
     status: str
     point: FlutterPoint | None
     sweep: SweepResult
-    limit: float
+    #: The limit, or a function giving it (evaluated when :attr:`limit` is first read).
+    _limit: float | Callable[[], float]
     extended: bool
     capped: int | None = None
+
+    @property
+    def limit(self) -> float:
+        """Highest reduced velocity the search would reach (the documented limit)."""
+        if callable(self._limit):
+            object.__setattr__(self, "_limit", float(self._limit()))
+        return float(self._limit)
 
     @property
     def searched(self) -> tuple[float, float]:
@@ -120,7 +128,8 @@ class FlutterSearch:
 
     def as_dict(self) -> dict[str, Any]:
         """JSON fields: ``status``, ``speed``, ``frequency``, ``mode``, ``searched``,
-        ``limit``, ``extended``, ``message`` (schema in ``docs/json.md``)."""
+        ``limit`` (``None`` if the search never needed its lazy limit), ``extended``,
+        ``message`` (schema in ``docs/json.md``)."""
         point = (
             self.point.as_dict()
             if self.point is not None
@@ -130,7 +139,8 @@ class FlutterSearch:
             "status": self.status,
             **point,
             "searched": list(self.searched),
-            "limit": self.limit,
+            # a limit never needed (a crossing within the speeds, no reference computed)
+            "limit": None if callable(self._limit) else float(self._limit),
             "extended": self.extended,
             "message": self.message(),
         }
@@ -205,9 +215,12 @@ def flutter_search(
         Coupled model.
     speeds : iterable of float, optional
         Increasing reduced velocities (default those of :func:`eigen_sweep`).
-    limit : float, optional
+    limit : float or callable, optional
         Highest speed of the extension (default :func:`speed_limit` of the system's
-        structure). A limit at or below the last speed means no extension.
+        structure). A limit at or below the last speed means no extension. A function of no
+        arguments is called only when the search needs the limit (no crossing in ``speeds``)
+        or the answer's :attr:`FlutterSearch.limit` is read: a limit from an expensive
+        reference then costs nothing when the crossing lies within the speeds.
     progress : bool
         Progress bar on stderr.
     max_extension : int, optional
@@ -234,9 +247,15 @@ def flutter_search(
         raise ValueError("speeds must be an increasing sequence of at least two values > 0")
     if limit is None:
         limit = speed_limit(system.structure, float(v[-1]))
-    limit = float(limit)
-    if not math.isfinite(limit) or limit <= 0:
-        raise ValueError(f"limit must be a finite reduced velocity > 0, got {limit}")
+    source = limit if callable(limit) else None
+    known: list[float] = [] if source is not None else [_checked_limit(limit)]
+
+    def documented() -> float:
+        if not known:
+            known.append(_checked_limit(source()))
+        return known[0]
+
+    end = float(v[-1])
     if max_extension is None:
         max_extension = max(MAX_EXTENSION_SPEEDS, EXTENSION_FACTOR * int(v.size))
     if isinstance(max_extension, bool) or not isinstance(max_extension, (int, np.integer)):
@@ -245,17 +264,19 @@ def flutter_search(
         raise ValueError(f"max_extension must be an integer >= 0, got {max_extension}")
     # the extension continues at the sweep's own step, at most max_extension of them
     step = min(float(np.diff(v).max()), _MAX_STEP)
-    reach = float(v[-1]) + max_extension * step
-    documented = limit
-    capped = int(max_extension) if limit > reach * (1 + 1e-12) else None
-    if capped is not None:
-        limit = reach
+    reach = end + max_extension * step
     if unstable_at(system, float(v[0])):
         sweep = eigen_sweep(system, v[:2])
-        limit = max(documented, float(v[-1]))
+        limit = _at_least(documented, end, known)
         return FlutterSearch("unstable-at-start", None, sweep, limit, False)
     sweep = eigen_sweep(system, v, progress=progress)
     point = flutter_point(system, sweep=sweep)
+    if point is not None:  # within the speeds: the limit decided nothing
+        return FlutterSearch("flutter", point, sweep, _at_least(documented, end, known), False)
+    limit = documented()
+    capped = int(max_extension) if limit > reach * (1 + 1e-12) else None
+    if capped is not None:
+        limit = reach
     extended = False
     # Extend in chunks that double the swept span each time, continuing the tracking, so
     # that a crossing just above the requested range costs little.
@@ -274,5 +295,22 @@ def flutter_search(
         extended = True
     status = "flutter" if point is not None else "none-below-limit"
     if point is not None:  # found within reach: the cap did not decide anything
-        limit, capped = documented, None
-    return FlutterSearch(status, point, sweep, max(limit, float(v[-1])), extended, capped)
+        limit, capped = documented(), None
+    return FlutterSearch(status, point, sweep, max(limit, end), extended, capped)
+
+
+def _checked_limit(limit: Any) -> float:
+    value = float(limit)
+    if not math.isfinite(value) or value <= 0:
+        raise ValueError(f"limit must be a finite reduced velocity > 0, got {value}")
+    return value
+
+
+def _at_least(
+    documented: Callable[[], float], end: float, known: list[float]
+) -> float | Callable[[], float]:
+    """The answer's limit, ``max(documented, end)``: a number when the limit is known, else
+    a function evaluated when it is read."""
+    if known:
+        return max(known[0], end)
+    return lambda: max(documented(), end)

@@ -13,15 +13,52 @@ Used by :mod:`aerorom.cases.section_flutter` and :mod:`aerorom.cases.row_flutter
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable
 from typing import Any
 
 from aerorom.aeroelastic.certify import CertifiedFlutter, certified_flutter, flutter_search
+from aerorom.aeroelastic.search import speed_limit
 from aerorom.cases.accuracy import Accuracy, section_accuracy
 from aerorom.cases.discretisation import section_estimate
 
-__all__ = ["accuracy_lattice", "certified_block", "estimate_block", "full_block"]
+__all__ = [
+    "accuracy_lattice",
+    "certified_block",
+    "estimate_block",
+    "full_block",
+    "reference_limit",
+]
+
+
+def reference_limit(
+    reference: Callable[[], dict[str, Any]],
+    structure: Any,
+    end: float,
+    eager: bool,
+    seconds: dict[str, float],
+) -> tuple[dict[str, Any] | None, float | Callable[[], float]]:
+    """The workflow's exact reference (``reference()``: Theodorsen's p-k for a section, the
+    cascade's k-method for a blade row) and the documented limit of its flutter searches,
+    :func:`aerorom.aeroelastic.search.speed_limit` from the reference's flutter and
+    divergence speeds. The reference is most of a study point's time: unless the answer
+    shows it (``eager``), it is computed only if a search needs the limit (no crossing in the
+    speeds), and the limit is returned as a function for :func:`~aerorom.aeroelastic.
+    search.flutter_search`."""
+    if eager:
+        t = time.perf_counter()
+        ref = reference()
+        seconds["reference"] = time.perf_counter() - t
+        return ref, speed_limit(structure, end, (ref["speed"], ref["divergence"]))
+    once = functools.cache(reference)
+
+    @functools.cache
+    def limit() -> float:
+        ref = once()
+        return speed_limit(structure, end, (ref["speed"], ref["divergence"]))
+
+    return None, limit
 
 
 def accuracy_lattice(

@@ -30,11 +30,16 @@ from typing import Any
 import numpy as np
 
 from aerorom.aeroelastic.cascade_flutter import reference_flutter
-from aerorom.aeroelastic.certify import speed_limit
 from aerorom.aeroelastic.coupling import AeroelasticSystem
 from aerorom.aeroelastic.sweep import DEFAULT_SPEEDS
 from aerorom.aeroelastic.theodorsen_flutter import theodorsen_divergence
-from aerorom.cases.blocks import accuracy_lattice, certified_block, estimate_block, full_block
+from aerorom.cases.blocks import (
+    accuracy_lattice,
+    certified_block,
+    estimate_block,
+    full_block,
+    reference_limit,
+)
 from aerorom.cases.results import FlutterResult
 from aerorom.cases.section_flutter import size_line
 from aerorom.cases.settings import AERO_STATES
@@ -138,9 +143,9 @@ def row_flutter(
     seconds: dict[str, float] = {}
     v = np.asarray(DEFAULT_SPEEDS if speeds is None else list(speeds), dtype=float)
     blade = row.blade
-    exact = _exact(aero, blade)
-    limit = speed_limit(blade, float(v[-1]), (exact["speed"], exact["divergence"]))
-    seconds["reference"] = time.perf_counter() - t0
+    eager = "exact" in blocks or accuracy is not None
+    reference = functools.partial(_exact, aero, blade)
+    exact, limit = reference_limit(reference, blade, float(v[-1]), eager, seconds)
     refined = None
     if accuracy is not None:
         given = (full_given, reduced, truncate)

@@ -27,11 +27,17 @@ from typing import Any
 
 import numpy as np
 
-from aerorom.aeroelastic.certify import flutter_search, speed_limit
+from aerorom.aeroelastic.certify import flutter_search
 from aerorom.aeroelastic.coupling import AeroelasticSystem
 from aerorom.aeroelastic.sweep import DEFAULT_SPEEDS
 from aerorom.aeroelastic.theodorsen_flutter import theodorsen_divergence, theodorsen_flutter
-from aerorom.cases.blocks import accuracy_lattice, certified_block, estimate_block, full_block
+from aerorom.cases.blocks import (
+    accuracy_lattice,
+    certified_block,
+    estimate_block,
+    full_block,
+    reference_limit,
+)
 from aerorom.cases.results import FlutterResult
 from aerorom.cases.settings import AERO_STATES
 from aerorom.limits import MAX_REFINED_STATES
@@ -150,9 +156,9 @@ def section_flutter(
     t0 = time.perf_counter()
     seconds: dict[str, float] = {}
     v = np.asarray(DEFAULT_SPEEDS if speeds is None else list(speeds), dtype=float)
-    theo = _reference(section)
-    limit = speed_limit(section, float(v[-1]), (theo["speed"], theo["divergence"]))
-    seconds["reference"] = time.perf_counter() - t0
+    eager = "theodorsen" in blocks or accuracy is not None
+    theo, limit = reference_limit(lambda: _reference(section), section, float(v[-1]), eager,
+                                  seconds)  # fmt: skip
     refined = None
     if accuracy is not None:
         given = (full_given, reduced, truncate)
