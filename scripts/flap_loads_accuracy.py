@@ -37,23 +37,9 @@ INPUTS = ("flap", "pitch", "plunge", "gust")
 OUTPUTS = ("lift", "moment", "hinge_moment")
 
 
-def gust_quadrature(output: str, k: float) -> complex:
-    """The load per unit gust ``e^{iks}`` at the leading edge (wash ``e^{-ik(x + 1)}``), by
-    the quadrature solution, the real and imaginary parts of the wash separately."""
-    g, big_g = ta.load_weight(output, E, C)
-    total = 0.0j
-    for part, unit in ((np.cos, 1.0), (np.sin, -1j)):
-        w = lambda x, part=part: part(k * (x + 1))  # noqa: E731
-        a0 = ta.zero_circulation(w, -1.0, g, (C,))
-        a1 = ta.zero_circulation(w, -1.0, big_g, (C,))
-        q = ta.wash_q(w, -1.0)
-        total += unit * (a0 + 1j * k * a1 + 2 * q * ta.circulation_factor(g, big_g, k, C))
-    return total
-
-
 def exact(name: str, output: str) -> np.ndarray:
     if name == "gust" and output == "hinge_moment":
-        return np.array([gust_quadrature(output, float(k)) for k in K])
+        return np.array([ta.gust_load(output, float(k), E, C) for k in K])
     return thin_airfoil_response(name, output, K, E, C)
 
 

@@ -316,15 +316,7 @@ def test_sears_lift_at_the_leading_edge_from_the_quadrature_solution(k):
     for a in (0.3,):
         loads = {}
         for out in ("lift", "moment"):
-            g, big_g = ta.load_weight(out, a, c)
-            total = 0.0j
-            for part, unit in ((np.cos, 1.0), (np.sin, -1j)):
-                w = lambda x, part=part: part(k * (x + 1))  # noqa: E731
-                a0 = ta.zero_circulation(w, -1.0, g, (c,))
-                a1 = ta.zero_circulation(w, -1.0, big_g, (c,))
-                q = ta.wash_q(w, -1.0)
-                total += unit * (a0 + 1j * k * a1 + 2 * q * ta.circulation_factor(g, big_g, k, c))
-            loads[out] = total
+            loads[out] = ta.gust_load(out, k, a, c)
         exact = gust_loads(k, elastic_axis=a)
         assert abs(loads["lift"] - exact["lift", "gust"]) < 1e-10
         assert abs(loads["moment"] - exact["moment", "gust"]) < 1e-10

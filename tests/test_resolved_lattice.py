@@ -26,22 +26,9 @@ E, C = -0.1, 0.6
 K = np.array([0.05, 0.2, 0.5])
 
 
-def _gust_hinge_moment(k: float) -> complex:
-    """The gust's hinge moment per unit gust at the leading edge, by quadrature."""
-    g, big_g = ta.load_weight("hinge_moment", E, C)
-    total = 0.0j
-    for part, unit in ((np.cos, 1.0), (np.sin, -1j)):
-        w = lambda x, part=part: part(k * (x + 1))  # noqa: E731
-        a0 = ta.zero_circulation(w, -1.0, g, (C,))
-        a1 = ta.zero_circulation(w, -1.0, big_g, (C,))
-        q = ta.wash_q(w, -1.0)
-        total += unit * (a0 + 1j * k * a1 + 2 * q * ta.circulation_factor(g, big_g, k, C))
-    return total
-
-
 def _errors(lattice: VortexLattice, name: str, output: str) -> np.ndarray:
     if name == "gust" and output == "hinge_moment":
-        ref = np.array([_gust_hinge_moment(float(k)) for k in K])
+        ref = np.array([ta.gust_load("hinge_moment", float(k), E, C) for k in K])
     else:
         ref = thin_airfoil_response(name, output, K, E, C)
     full = frequency_response(lattice, name, output, K, discretisation=False)["full"]

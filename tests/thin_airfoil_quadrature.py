@@ -220,3 +220,18 @@ def channel_load(output: str, channel: str, k: float, elastic_axis: float, hinge
     a0, a1, q = channel_parts(output, channel, elastic_axis, hinge)
     g, G = load_weight(output, elastic_axis, hinge)
     return a0 + 1j * k * a1 + 2 * q * circulation_factor(g, G, k, hinge)
+
+
+def gust_load(output: str, k: float, elastic_axis: float, hinge: float) -> complex:
+    """The complex load per unit gust ``e^{iks}`` measured at the leading edge (the wash
+    ``e^{-ik(x + 1)}``), its real and imaginary wash parts solved separately; ``hinge`` sets
+    the hinge moment's arm (and the weights' break point)."""
+    g, G = load_weight(output, elastic_axis, hinge)
+    total = 0.0j
+    for part, unit in ((np.cos, 1.0), (np.sin, -1j)):
+        w = lambda x, part=part: part(k * (x + 1))  # noqa: E731
+        a0 = zero_circulation(w, -1.0, g, (hinge,))
+        a1 = zero_circulation(w, -1.0, G, (hinge,))
+        q = wash_q(w, -1.0)
+        total += unit * (a0 + 1j * k * a1 + 2 * q * circulation_factor(g, G, k, hinge))
+    return total
