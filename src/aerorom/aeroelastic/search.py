@@ -19,6 +19,7 @@ the flutter or divergence speed lies below the sweep). See ``docs/aeroelasticity
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -247,13 +248,11 @@ def flutter_search(
         raise ValueError("speeds must be an increasing sequence of at least two values > 0")
     if limit is None:
         limit = speed_limit(system.structure, float(v[-1]))
-    source = limit if callable(limit) else None
-    known: list[float] = [] if source is not None else [_checked_limit(limit)]
-
-    def documented() -> float:
-        if not known:
-            known.append(_checked_limit(source()))
-        return known[0]
+    lazy = callable(limit)
+    given = limit
+    documented = functools.cache(lambda: _checked_limit(given() if lazy else given))
+    if not lazy:
+        documented()  # a bad number is refused before any work
 
     end = float(v[-1])
     if max_extension is None:
@@ -267,12 +266,12 @@ def flutter_search(
     reach = end + max_extension * step
     if unstable_at(system, float(v[0])):
         sweep = eigen_sweep(system, v[:2])
-        limit = _at_least(documented, end, known)
+        limit = _at_least(documented, end, lazy)
         return FlutterSearch("unstable-at-start", None, sweep, limit, False)
     sweep = eigen_sweep(system, v, progress=progress)
     point = flutter_point(system, sweep=sweep)
     if point is not None:  # within the speeds: the limit decided nothing
-        return FlutterSearch("flutter", point, sweep, _at_least(documented, end, known), False)
+        return FlutterSearch("flutter", point, sweep, _at_least(documented, end, lazy), False)
     limit = documented()
     capped = int(max_extension) if limit > reach * (1 + 1e-12) else None
     if capped is not None:
@@ -307,10 +306,8 @@ def _checked_limit(limit: Any) -> float:
 
 
 def _at_least(
-    documented: Callable[[], float], end: float, known: list[float]
+    documented: Callable[[], float], end: float, lazy: bool
 ) -> float | Callable[[], float]:
-    """The answer's limit, ``max(documented, end)``: a number when the limit is known, else
-    a function evaluated when it is read."""
-    if known:
-        return max(known[0], end)
-    return lambda: max(documented(), end)
+    """The answer's limit, ``max(documented, end)``: a number when the limit was given as
+    one, else a function evaluated when it is read."""
+    return (lambda: max(documented(), end)) if lazy else max(documented(), end)
